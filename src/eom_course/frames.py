@@ -15,6 +15,8 @@ import sympy.physics.mechanics as me
 
 from ._checks import check_positive
 
+HALF = sm.Rational(1, 2)
+
 
 @dataclass(frozen=True)
 class PlanarLink:
@@ -58,7 +60,7 @@ def planar_link(
     angle,
     rate,
     length,
-    com_fraction=sm.Rational(1, 2),
+    com_fraction=HALF,
 ) -> PlanarLink:
     """Build the frame and the points of a planar link hanging from ``pivot``.
 

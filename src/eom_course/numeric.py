@@ -106,7 +106,7 @@ class NumericRHS:
         n = self.n_states
         entries = np.broadcast_arrays(*self._m(list(y), self._values), np.empty(shape[1:]))[:-1]
         # Batched solve: move the case axis first, (k, n, n) @ x = (k, n).
-        mass = np.moveaxis(np.stack(entries).reshape((n, n) + shape[1:]), (0, 1), (-2, -1))
+        mass = np.moveaxis(np.stack(entries).reshape((n, n, *shape[1:])), (0, 1), (-2, -1))
         forcing = np.moveaxis(np.stack(rows), 0, -1)
         return np.moveaxis(np.linalg.solve(mass, forcing[..., None])[..., 0], -1, 0)
 
