@@ -130,8 +130,9 @@ def simulate(
     rhs : ``f(t, y)``, e.g. from :func:`eom_course.numeric.make_rhs`.
     t_span : ``(t0, t1)`` in s, with ``t1 > t0``.
     y0 : initial state, shape ``(n_states,)``, in the order of ``rhs.names``.
-    method, rtol, atol : passed to ``solve_ivp``; the defaults (DOP853,
-        1e-10) keep the pendulum's energy constant to about 1e-10.
+    method, rtol, atol : passed to ``solve_ivp``. The defaults (DOP853,
+        ``rtol = atol = 1e-10``) hold the pendulum's total energy over a 10 s
+        run to within 1e-8 of its initial kinetic energy.
     n_points : number of equally spaced output samples, if ``t_eval`` is not given.
     events : event functions ``g(t, y)``, passed to ``solve_ivp``.
     names : state names, default ``rhs.names``.
