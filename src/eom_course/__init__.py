@@ -10,6 +10,7 @@ One small module per concern, in the order of the eight-step workflow:
 - :mod:`eom_course.numeric` - ``lambdify(cse=True)`` right-hand sides and functions
 - :mod:`eom_course.simulate` - ``solve_ivp`` for one case or a stacked sweep (step 8)
 - :mod:`eom_course.analysis` - amplitude, spectra, frequency and period
+- :mod:`eom_course.plotting` - time histories, phase portraits and colour-coded sweeps
 """
 
 from importlib.metadata import PackageNotFoundError, version
