@@ -28,7 +28,7 @@ def test_n_link_of_one_is_the_rigid_pendulum():
 
 def test_n_link_potential_energy_of_hanging_chain():
     model = n_link_pendulum(3)
-    m, L, w, g = model.parameters
+    m, L, _, g = model.parameters
     hanging = {q: 0 for q in model.q}
     # centres at depths L/2, 3L/2, 5L/2
     assert sm.simplify(me.msubs(model.potential_energy, hanging) + m * g * L * sm.Rational(9, 2)) == 0

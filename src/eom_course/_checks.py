@@ -110,5 +110,72 @@ def check_parameter_values(
             raise ValueError(
                 f"The value of {symbol} must be a number or a 1-D array of cases, got shape {array.shape}."
             )
+        # A symbol declared positive (lengths, masses, densities, g) must get a positive value.
+        if getattr(symbol, "is_positive", None) and np.any(array <= 0):
+            raise ValueError(
+                f"{symbol} is declared positive, but its value {value} is not; "
+                "give lengths, masses, densities and g as positive numbers in SI units."
+            )
+        if getattr(symbol, "is_nonnegative", None) and np.any(array < 0):
+            raise ValueError(f"{symbol} is declared non-negative, but its value {value} is negative.")
         out[symbol] = float(array) if array.ndim == 0 else array
     return out
+
+
+def check_instance(name: str, value: object, kind: type | tuple[type, ...], hint: str = "") -> None:
+    """Raise ``TypeError`` unless ``value`` is an instance of ``kind``; ``hint`` says where to get one."""
+    if not isinstance(value, kind):
+        kinds = kind if isinstance(kind, tuple) else (kind,)
+        expected = " or ".join(k.__name__ for k in kinds)
+        raise TypeError(f"{name} must be a {expected}, got {type(value).__name__}." + (f" {hint}" if hint else ""))
+
+
+def check_name(name: str, value: object) -> str:
+    """Return ``value`` when it is a non-empty string usable as a name, else raise."""
+    if not isinstance(value, str) or not value.strip():
+        raise TypeError(f"{name} must be a non-empty string, got {value!r}.")
+    return value
+
+
+def check_identifier(name: str, value: object) -> str:
+    """Return ``value`` when it is a valid Python identifier (a symbol name such as ``"theta"``)."""
+    if not isinstance(value, str) or not value.isidentifier():
+        raise ValueError(
+            f"{name} must be a single symbol name such as 'theta' (letters, digits, underscores), got {value!r}."
+        )
+    return value
+
+
+def check_number(name: str, value: object, *, positive: bool = False) -> float:
+    """Return ``value`` as a finite float (and > 0 when ``positive``), else raise."""
+    if isinstance(value, bool) or not is_numeric(value) or (isinstance(value, sm.Basic) and not value.is_number):
+        raise TypeError(f"{name} must be a number, got {value!r}.")
+    number = float(value)
+    if not math.isfinite(number):
+        raise ValueError(f"{name} must be a finite number, got {value}.")
+    if positive and number <= 0:
+        raise ValueError(f"{name} must be positive, got {value}.")
+    return number
+
+
+def check_dynamic_symbols(name: str, values: object) -> tuple:
+    """Return ``values`` as a tuple of functions of time (``dynamicsymbols``), refusing anything else."""
+    from sympy.core.function import AppliedUndef
+    from sympy.physics.mechanics import dynamicsymbols
+
+    t = dynamicsymbols._t
+    try:
+        items = tuple(values)  # type: ignore[arg-type]
+    except TypeError:
+        raise TypeError(f"{name} must be a sequence of dynamic symbols, got {type(values).__name__}.") from None
+    if not items:
+        raise ValueError(f"{name} is empty; give at least one dynamic symbol.")
+    bad = [v for v in items if not (isinstance(v, AppliedUndef) and v.args == (t,))]
+    if bad:
+        raise TypeError(
+            f"{name} must hold functions of time made with dynamicsymbols (such as theta(t)); "
+            f"{', '.join(map(str, bad))} is not one. Derivatives belong to the speeds, not to the states."
+        )
+    if len(set(items)) != len(items):
+        raise ValueError(f"{name} lists a symbol more than once: {items}.")
+    return items

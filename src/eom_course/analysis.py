@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.signal import get_window
 
-from ._checks import check_finite_array
+from ._checks import check_finite_array, check_number
 
 
 def _check_record(t, x) -> tuple[np.ndarray, np.ndarray, float]:
@@ -47,7 +47,12 @@ def spectrum(t, x, *, pad_factor: int = 8, window: str = "hann") -> tuple[np.nda
     if not isinstance(pad_factor, (int, np.integer)) or pad_factor < 1:
         raise ValueError(f"pad_factor must be a whole number >= 1, got {pad_factor!r}.")
     n = t.size
-    w = get_window(window, n)
+    try:
+        w = get_window(window, n)
+    except ValueError as exc:
+        raise ValueError(
+            f"Unknown window {window!r} ({exc}); use a name from scipy.signal.get_window, such as 'hann' or 'boxcar'."
+        ) from None
     x = (x - x.mean(axis=-1, keepdims=True)) * w
     n_fft = int(pad_factor) * n
     a = np.abs(np.fft.rfft(x, n=n_fft, axis=-1)) * 2 / w.sum()
@@ -75,8 +80,9 @@ def crossing_times(t, x, level: float = 0.0, direction: int = 1) -> list[np.ndar
     x = check_finite_array("x", x)
     if x.shape[-1:] != t.shape:
         raise ValueError(f"x must have the time axis last with {t.size} samples to match t; got shape {x.shape}.")
-    if direction not in (-1, 0, 1):
+    if isinstance(direction, bool) or direction not in (-1, 0, 1):
         raise ValueError(f"direction must be +1 (upward), -1 (downward) or 0 (both), got {direction!r}.")
+    level = check_number("level", level)
 
     def one(row):
         d = row - level
@@ -97,4 +103,6 @@ def period_from_crossings(times) -> float:
     than one period.
     """
     times = check_finite_array("times", times, ndim=1)
+    if np.any(np.diff(times) <= 0):
+        raise ValueError("times must be increasing: give the crossing (or event) times of one case, in order.")
     return float(np.mean(np.diff(times))) if times.size >= 2 else float("nan")

@@ -10,7 +10,7 @@ from __future__ import annotations
 import sympy as sm
 import sympy.physics.mechanics as me
 
-from ._checks import check_positive
+from ._checks import check_instance, check_name, check_positive
 
 #: Density of aluminium in kg/m^3 (a typical wrought alloy such as 6061 is 2700).
 ALUMINIUM_DENSITY = 2700.0
@@ -58,6 +58,9 @@ def uniform_beam(
     ``thickness=0`` gives the thin-plate inertia, which is exact for
     rotation about ``frame.z``.
     """
+    check_name("name", name)
+    check_instance("frame", frame, me.ReferenceFrame, "Use the link's body-fixed frame (PlanarLink.frame).")
+    check_instance("masscenter", masscenter, me.Point, "Use the link's centre of mass (PlanarLink.masscenter).")
     for label, value in (("mass", mass), ("length", length), ("width", width)):
         check_positive(label, value)
     if thickness != 0:

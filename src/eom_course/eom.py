@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import sympy as sm
 import sympy.physics.mechanics as me
 
-from ._checks import check_choice
+from ._checks import check_choice, check_dynamic_symbols, check_instance
 from .models import MechanicalModel
 
 METHODS = ("kane", "lagrange")
@@ -35,6 +35,43 @@ class FirstOrderEOM:
     forcing: sm.Matrix
     method: str
 
+    def __post_init__(self) -> None:
+        # Refuse equations that are not first order in the states: a solver could not use them.
+        states = check_dynamic_symbols("states", self.states)
+        object.__setattr__(self, "states", states)
+        for label in ("mass_matrix", "forcing"):
+            value = getattr(self, label)
+            if not isinstance(value, sm.MatrixBase):
+                try:
+                    value = sm.Matrix(value)
+                except (TypeError, ValueError, sm.SympifyError):
+                    raise TypeError(f"{label} must be a sympy Matrix, got {type(value).__name__}.") from None
+                object.__setattr__(self, label, value)
+        n = len(states)
+        if self.mass_matrix.shape != (n, n) or self.forcing.shape != (n, 1):
+            raise ValueError(
+                f"The EOM has {n} states but a {self.mass_matrix.shape} mass matrix and a {self.forcing.shape} "
+                f"forcing vector; expected ({n}, {n}) and ({n}, 1), so that mass_matrix * d(states)/dt = forcing."
+            )
+        derivatives = self.mass_matrix.atoms(sm.Derivative) | self.forcing.atoms(sm.Derivative)
+        if derivatives:
+            raise ValueError(
+                "The EOM is not in first-order form: it still contains "
+                + ", ".join(sorted(map(str, derivatives)))
+                + ". Replace each derivative of a coordinate by its speed (e.g. theta' -> omega) "
+                "and move the accelerations into mass_matrix * d(states)/dt."
+            )
+        others = me.find_dynamicsymbols(self.mass_matrix) | me.find_dynamicsymbols(self.forcing)
+        others -= set(states)
+        if others:
+            raise ValueError(
+                "The EOM depends on " + ", ".join(sorted(map(str, others))) + ", which "
+                f"{'is' if len(others) == 1 else 'are'} not among the states {states}; "
+                "add them to the states or give them a value."
+            )
+        if not isinstance(self.method, str):
+            raise TypeError(f"method must be a string naming how the EOM was derived, got {self.method!r}.")
+
     @property
     def n_states(self) -> int:
         return len(self.states)
@@ -52,7 +89,13 @@ class FirstOrderEOM:
         Cheap for a few degrees of freedom; for larger systems prefer the
         numerical solve that :func:`eom_course.numeric.make_rhs` does.
         """
-        rhs = self.mass_matrix.LUsolve(self.forcing)
+        try:
+            rhs = self.mass_matrix.LUsolve(self.forcing)
+        except ValueError as exc:  # sympy reports a singular matrix as ValueError
+            raise ValueError(
+                f"The mass matrix is singular ({exc}); the EOM cannot be solved for d(states)/dt. "
+                "Check that every body has mass and inertia and the speeds are independent."
+            ) from None
         return sm.simplify(rhs) if simplify else rhs
 
 
@@ -70,8 +113,11 @@ def derive_eom(model: MechanicalModel, method: str = "kane") -> FirstOrderEOM:
     ``u_i = q_i'`` (those of every model in :mod:`eom_course.models`).
     """
     method = check_choice("method", method, METHODS)
-    if not isinstance(model, MechanicalModel):
-        raise TypeError(f"model must be a MechanicalModel (see eom_course.models), got {type(model).__name__}.")
+    check_instance("model", model, MechanicalModel, "Build one with eom_course.models, e.g. rigid_pendulum().")
+    check_dynamic_symbols("model.q", model.q)
+    check_dynamic_symbols("model.u", model.u)
+    if not model.bodies:
+        raise ValueError("The model has no bodies; add at least one RigidBody or Particle with mass.")
     if len(model.q) != len(model.u) or len(model.kd_eqs) != len(model.q):
         raise ValueError(
             f"The model has {len(model.q)} coordinates, {len(model.u)} speeds and "

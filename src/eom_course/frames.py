@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import sympy as sm
 import sympy.physics.mechanics as me
 
-from ._checks import check_positive
+from ._checks import check_instance, check_name, check_positive
 
 HALF = sm.Rational(1, 2)
 
@@ -46,6 +46,8 @@ def link_frame(name: str, parent: me.ReferenceFrame, angle, rate=None) -> me.Ref
     (so that ``rate`` is the generalized speed); otherwise sympy keeps
     ``angle.diff(t) * parent.z``.
     """
+    check_name("name", name)
+    check_instance("parent", parent, me.ReferenceFrame, "Create it with sympy.physics.mechanics.ReferenceFrame('N').")
     frame = me.ReferenceFrame(name)
     frame.orient_axis(parent, parent.z, angle)
     if rate is not None:
@@ -61,6 +63,7 @@ def planar_link(
     rate,
     length,
     com_fraction=HALF,
+    frame_name: str | None = None,
 ) -> PlanarLink:
     """Build the frame and the points of a planar link hanging from ``pivot``.
 
@@ -73,14 +76,26 @@ def planar_link(
         angular rate (rad/s) about ``parent.z``.
     length : pivot-to-tip length in m (number or symbol).
     com_fraction : where the centre of mass sits along the link, 0 (pivot) to 1 (tip).
+    frame_name : name of the body-fixed frame, default ``f"{name}_frame"``; a
+        short capital such as ``"B"`` prints its unit vectors as ``b_x, b_y, b_z``.
 
     Velocities of the centre of mass and the tip are found with the two-point
     theorem, ``v_P = v_O + omega x r_OP``, both points being fixed in the link.
     """
+    check_name("name", name)
+    check_instance("parent", parent, me.ReferenceFrame, "Create it with sympy.physics.mechanics.ReferenceFrame('N').")
+    check_instance("pivot", pivot, me.Point, "Create it with sympy.physics.mechanics.Point('O').")
+    try:
+        pivot.vel(parent)
+    except ValueError:
+        raise ValueError(
+            f"The velocity of the pivot {pivot.name} in {parent.name} is not known; "
+            f"set it first, e.g. {pivot.name}.set_vel({parent.name}, 0) for a fixed pivot."
+        ) from None
     check_positive("length", length)
     if sm.sympify(com_fraction).is_number and not 0 <= float(com_fraction) <= 1:
         raise ValueError(f"com_fraction must lie between 0 (pivot) and 1 (tip), got {com_fraction}.")
-    frame = link_frame(f"{name}_frame", parent, angle, rate)
+    frame = link_frame(frame_name or f"{name}_frame", parent, angle, rate)
     masscenter = pivot.locatenew(f"{name}_G", -com_fraction * length * frame.y)
     tip = pivot.locatenew(f"{name}_tip", -length * frame.y)
     masscenter.v2pt_theory(pivot, parent, frame)

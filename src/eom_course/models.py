@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import sympy as sm
 import sympy.physics.mechanics as me
 
+from ._checks import check_identifier, check_positive
 from .bodies import uniform_beam
 from .frames import PlanarLink, planar_link
 
@@ -71,15 +72,21 @@ def rigid_pendulum(
     is ``theta`` and its rate ``omega``. Any of ``m, L, w, g`` may be given as a
     number or an expression; by default each is a positive symbol.
     """
+    check_identifier("angle_name", angle_name)
+    check_identifier("rate_name", rate_name)
+    if angle_name == rate_name:
+        raise ValueError(f"angle_name and rate_name must differ, both are {angle_name!r}.")
     m = sm.Symbol("m", positive=True) if m is None else sm.sympify(m)
     L = sm.Symbol("L", positive=True) if L is None else sm.sympify(L)
     w = sm.Symbol("w", positive=True) if w is None else sm.sympify(w)
     g = sm.Symbol("g", positive=True) if g is None else sm.sympify(g)
+    # Mass, length and width are checked where the beam is built; g only here.
+    check_positive("g", g)
     theta, omega = me.dynamicsymbols(f"{angle_name} {rate_name}")
     N = me.ReferenceFrame("N")
     O = me.Point("O")
     O.set_vel(N, 0)
-    link = planar_link("beam", N, O, theta, omega, L)
+    link = planar_link("beam", N, O, theta, omega, L, frame_name="B")
     beam = uniform_beam("beam", link.frame, link.masscenter, m, L, w)
     gravity = me.Force(link.masscenter, -m * g * N.y)
     potential = m * g * link.masscenter.pos_from(O).dot(N.y)
@@ -118,7 +125,7 @@ def n_link_pendulum(n: int) -> MechanicalModel:
     links, bodies, loads = [], [], []
     potential = sm.S.Zero
     for i in range(n):
-        link = planar_link(f"link{i}", N, pivot, q[i], u[i], L)
+        link = planar_link(f"link{i}", N, pivot, q[i], u[i], L, frame_name=f"B{i}")
         links.append(link)
         bodies.append(uniform_beam(f"link{i}", link.frame, link.masscenter, m, L, w))
         loads.append(me.Force(link.masscenter, -m * g * N.y))
