@@ -15,7 +15,7 @@ import numpy as np
 import sympy as sm
 import sympy.physics.mechanics as me
 
-from ._checks import check_parameter_values
+from ._checks import check_dynamic_symbols, check_parameter_values
 from .eom import FirstOrderEOM
 
 
@@ -99,16 +99,25 @@ class NumericRHS:
             raise ValueError(
                 f"y must have shape ({self.n_states},) or ({self.n_states}, k) for states {self.names}, got {y.shape}."
             )
-        shape = y.shape
-        rows = np.broadcast_arrays(*self._f(list(y), self._values), np.empty(shape[1:]))[:-1]
-        if self._diagonal:
-            return np.stack(rows)
+        # The shape of the cases: y's trailing axes, widened by any parameter arrays.
+        cases = y.shape[1:] if self.n_cases is None else np.broadcast_shapes(y.shape[1:], (self.n_cases,))
         n = self.n_states
-        entries = np.broadcast_arrays(*self._m(list(y), self._values), np.empty(shape[1:]))[:-1]
-        # Batched solve: move the case axis first, (k, n, n) @ x = (k, n).
-        mass = np.moveaxis(np.stack(entries).reshape((n, n, *shape[1:])), (0, 1), (-2, -1))
-        forcing = np.moveaxis(np.stack(rows), 0, -1)
-        return np.moveaxis(np.linalg.solve(mass, forcing[..., None])[..., 0], -1, 0)
+        rows = self._f(list(y), self._values)
+        # Fill preallocated arrays row by row: constant rows (such as 0) broadcast
+        # on assignment, which is cheaper than broadcast_arrays + stack per call.
+        if self._diagonal:
+            out = np.empty((n, *cases))
+            for i, row in enumerate(rows):
+                out[i] = row
+            return out
+        # Batched solve with the case axes first: (..., n, n) @ x = (..., n).
+        mass = np.empty((*cases, n, n))
+        for i, entry in enumerate(self._m(list(y), self._values)):
+            mass[..., i // n, i % n] = entry
+        forcing = np.empty((*cases, n, 1))
+        for i, row in enumerate(rows):
+            forcing[..., i, 0] = row
+        return np.moveaxis(np.linalg.solve(mass, forcing)[..., 0], -1, 0)
 
 
 def make_rhs(eom: FirstOrderEOM, params: Mapping, *, cse: bool = True) -> NumericRHS:
@@ -139,6 +148,19 @@ def make_function(
     """
     single = not isinstance(exprs, (list, tuple, sm.MatrixBase))
     items = [exprs] if single else list(exprs)
+    if not items:
+        raise ValueError("exprs is empty; give one expression or a list of them.")
+    for i, item in enumerate(items):
+        try:
+            items[i] = sm.sympify(item, strict=True)
+        except sm.SympifyError:
+            raise TypeError(
+                f"exprs must be sympy expressions or numbers, got {type(item).__name__} "
+                "(for a vector, take a component, e.g. v.dot(N.x))."
+            ) from None
+        if isinstance(items[i], sm.MatrixBase) or not isinstance(items[i], sm.Expr):
+            raise TypeError(f"Each expression must be a scalar sympy expression, got {type(items[i]).__name__}.")
+    states = check_dynamic_symbols("states", states)
     plain = _plain_symbols(states)
     items = [_to_plain(e, states, plain) for e in items]
     symbols = _parameter_symbols(items, plain)
