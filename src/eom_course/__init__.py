@@ -10,7 +10,9 @@ One small module per concern, in the order of the eight-step workflow:
 - :mod:`eom_course.numeric` - ``lambdify(cse=True)`` right-hand sides and functions
 - :mod:`eom_course.simulate` - ``solve_ivp`` for one case or a stacked sweep (step 8)
 - :mod:`eom_course.analysis` - amplitude, spectra, frequency and period
+- :mod:`eom_course.exact` - exact period and motion of the pendulum (elliptic functions), for checks
 - :mod:`eom_course.plotting` - time histories, phase portraits and colour-coded sweeps
+- :mod:`eom_course.animation` - the pendulum animated inline (``to_jshtml``) and an interactive explorer
 """
 
 from importlib.metadata import PackageNotFoundError, version
