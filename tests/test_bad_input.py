@@ -449,3 +449,45 @@ def test_exact_solutions_refuse_bad_values():
         exact.period_from_amplitude(-0.1, 3.8)
     with pytest.raises(ValueError, match=r"omega_n must be positive"):
         exact.period_from_amplitude(0.5, 0.0)
+
+
+# --- plotting and animation -------------------------------------------------
+
+
+def test_unknown_colour_map_is_named():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from eom_course.plotting import colored_lines
+
+    fig, ax = plt.subplots()
+    x = np.tile(np.linspace(0, 1, 5), (2, 1))
+    with pytest.raises(ValueError, match="Unknown colour map 'not_a_map'"):
+        colored_lines(ax, x, x, [1.0, 2.0], cmap="not_a_map")
+    plt.close(fig)
+
+
+def test_panel_label_needs_text():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from eom_course.plotting import panel_label
+
+    fig, ax = plt.subplots()
+    with pytest.raises(TypeError, match="text must be a string"):
+        panel_label(ax, 1)
+    plt.close(fig)
+
+
+def test_cycle_time_refuses_a_sweep():
+    from eom_course.animation import cycle_time
+    from eom_course.simulate import Sweep
+
+    t = np.linspace(0, 1, 11)
+    many = Sweep(t=t, y=np.zeros((3, 2, 11)), names=("theta", "omega"), status=0, message="", nfev=0)
+    with pytest.raises(TypeError, match=r"sweep.case\(i\)"):
+        cycle_time(many)

@@ -32,7 +32,7 @@ from matplotlib.figure import Figure
 from ._checks import check_finite_array, check_positive
 from .analysis import crossing_times
 from .plotting import plot_phase
-from .simulate import Simulation, simulate
+from .simulate import Simulation, Sweep, simulate
 
 #: Frames per second of an animation.
 FPS = 20
@@ -252,6 +252,11 @@ def cycle_time(sim: Simulation) -> float:
     its angle next crosses zero in the starting direction, a rotating one when
     it has turned through a full revolution, ``2 pi``.
     """
+    if not isinstance(sim, Simulation) or isinstance(sim, Sweep) or sim.y.ndim != 2:
+        raise TypeError(
+            f"sim must be one Simulation (from simulate()), got {type(sim).__name__}; "
+            "for a sweep, pass one case with sweep.case(i)."
+        )
     theta, omega = sim["theta"], sim["omega"]
     forward = theta * (1.0 if omega[0] >= 0 else -1.0)  # the motion starts towards positive angles
     later = sim.t > sim.t[0] + 1e-9 * (sim.t[-1] - sim.t[0])

@@ -40,8 +40,21 @@ FREQUENCY_LABEL = "Frequency $f$ (Hz)"
 PANEL_SIZE = (4.2, 3.0)
 
 
+def _colormap(cmap: str | Colormap) -> Colormap:
+    if isinstance(cmap, Colormap):
+        return cmap
+    if isinstance(cmap, str) and cmap in matplotlib.colormaps:
+        return matplotlib.colormaps[cmap]
+    raise ValueError(
+        f"Unknown colour map {cmap!r}; give a Colormap or one of matplotlib's names "
+        "(e.g. 'turbo', 'coolwarm'); see matplotlib.colormaps."
+    )
+
+
 def panel_label(ax: Axes, text: str) -> None:
     """Write a panel letter such as ``"(a)"`` in the top left corner of ``ax``."""
+    if not isinstance(text, str):
+        raise TypeError(f"text must be a string such as '(a)', got {type(text).__name__}.")
     ax.text(
         0.02,
         0.97,
@@ -219,7 +232,7 @@ def colored_lines(
     collection = LineCollection(
         np.stack([x, y], axis=-1),
         array=values,
-        cmap=matplotlib.colormaps[cmap] if isinstance(cmap, str) else cmap,
+        cmap=_colormap(cmap),
         norm=norm,
         linewidths=linewidth,
         alpha=alpha,
