@@ -10,6 +10,7 @@ import numpy as np
 from scipy.signal import get_window
 
 from ._checks import check_finite_array, check_number
+from ._types import ArrayLike
 
 
 def _check_record(t, x) -> tuple[np.ndarray, np.ndarray, float]:
@@ -25,13 +26,13 @@ def _check_record(t, x) -> tuple[np.ndarray, np.ndarray, float]:
     return t, x, float(dt[0])
 
 
-def amplitude(x) -> np.ndarray:
+def amplitude(x: ArrayLike) -> np.ndarray:
     """Half the peak-to-peak range of ``x`` along the last axis (same units as ``x``)."""
     x = check_finite_array("x", x)
     return (x.max(axis=-1) - x.min(axis=-1)) / 2
 
 
-def spectrum(t, x, *, pad_factor: int = 8, window: str = "hann") -> tuple[np.ndarray, np.ndarray]:
+def spectrum(t: ArrayLike, x: ArrayLike, *, pad_factor: int = 8, window: str = "hann") -> tuple[np.ndarray, np.ndarray]:
     """One-sided amplitude spectrum of ``x(t)``.
 
     The mean is removed, a ``window`` is applied and the record is zero-padded
@@ -59,7 +60,7 @@ def spectrum(t, x, *, pad_factor: int = 8, window: str = "hann") -> tuple[np.nda
     return np.fft.rfftfreq(n_fft, dt), a
 
 
-def dominant_frequency(t, x, *, pad_factor: int = 8, window: str = "hann") -> np.ndarray:
+def dominant_frequency(t: ArrayLike, x: ArrayLike, *, pad_factor: int = 8, window: str = "hann") -> np.ndarray:
     """Frequency in Hz of the highest peak of :func:`spectrum`, excluding 0 Hz.
 
     Shape ``x.shape[:-1]``. Reliable only when the record holds several cycles;
@@ -69,7 +70,7 @@ def dominant_frequency(t, x, *, pad_factor: int = 8, window: str = "hann") -> np
     return f[1:][np.argmax(a[..., 1:], axis=-1)]
 
 
-def crossing_times(t, x, level: float = 0.0, direction: int = 1) -> list[np.ndarray] | np.ndarray:
+def crossing_times(t: ArrayLike, x: ArrayLike, level: float = 0.0, direction: int = 1) -> list[np.ndarray] | np.ndarray:
     """Times in s at which ``x`` crosses ``level`` (linear interpolation between samples).
 
     ``direction`` +1 counts upward crossings, -1 downward, 0 both. For ``x`` of
@@ -96,7 +97,7 @@ def crossing_times(t, x, level: float = 0.0, direction: int = 1) -> list[np.ndar
     return one(x) if x.ndim == 1 else [one(row) for row in x.reshape(-1, t.size)]
 
 
-def period_from_crossings(times) -> float:
+def period_from_crossings(times: ArrayLike) -> float:
     """Mean period in s from successive same-direction crossing (or event) times.
 
     Returns NaN when fewer than two crossings are given: the record is shorter

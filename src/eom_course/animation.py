@@ -22,6 +22,7 @@ from __future__ import annotations
 import io
 import logging
 from collections.abc import Callable
+from typing import TYPE_CHECKING, Any
 
 import matplotlib
 import numpy as np
@@ -29,7 +30,11 @@ from matplotlib.animation import FuncAnimation
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
+if TYPE_CHECKING:
+    import IPython.display
+
 from ._checks import check_finite_array, check_positive
+from ._types import ArrayLike
 from .analysis import crossing_times
 from .plotting import plot_phase
 from .simulate import Simulation, Sweep, simulate
@@ -53,7 +58,7 @@ _BEAM_COLOUR = "tab:blue"
 _TRACE_COLOUR = "tab:orange"
 
 
-def tip_positions(theta, length: float) -> tuple[np.ndarray, np.ndarray]:
+def tip_positions(theta: ArrayLike, length: float) -> tuple[np.ndarray, np.ndarray]:
     """Tip coordinates ``(x, y)`` in m of a link of ``length`` m at angles ``theta`` (rad).
 
     ``theta`` may have any shape; ``x`` and ``y`` have the same shape.
@@ -63,7 +68,7 @@ def tip_positions(theta, length: float) -> tuple[np.ndarray, np.ndarray]:
     return length * np.sin(theta), -length * np.cos(theta)
 
 
-def frame_times(t, *, fps: float = FPS, max_seconds: float = MAX_SECONDS) -> np.ndarray:
+def frame_times(t: ArrayLike, *, fps: float = FPS, max_seconds: float = MAX_SECONDS) -> np.ndarray:
     """Times in s of the frames of an animation of a record sampled at ``t``.
 
     Frames are ``1 / fps`` apart from ``t[0]`` up to the end of the record, or
@@ -127,8 +132,8 @@ class PendulumAnimation(FuncAnimation):
 
 
 def animate_pendulum(
-    t,
-    theta,
+    t: ArrayLike,
+    theta: ArrayLike,
     length: float,
     *,
     trace: bool = True,
@@ -234,7 +239,7 @@ def animation_html(anim: FuncAnimation, *, embed_limit_mb: float = EMBED_LIMIT_M
     return html
 
 
-def show_animation(anim: FuncAnimation, **kwargs):
+def show_animation(anim: FuncAnimation, **kwargs: Any) -> IPython.display.HTML:
     """An :class:`IPython.display.HTML` object that plays ``anim`` in a notebook.
 
     Leave it as the last expression of a cell. Keyword arguments go to
@@ -266,7 +271,7 @@ def cycle_time(sim: Simulation) -> float:
     return float(min(ends) - sim.t[0]) if ends else float("nan")
 
 
-def wrap_angle(theta) -> np.ndarray:
+def wrap_angle(theta: ArrayLike) -> np.ndarray:
     """Angles in rad wrapped into ``[-pi, pi)``, the same shape as ``theta``."""
     theta = check_finite_array("theta", theta)
     return (theta + np.pi) % (2 * np.pi) - np.pi
@@ -396,7 +401,7 @@ class InitialRateExplorer:
         self.figure = draw_initial_rate_case(self.simulation, self._length, critical_rate=self._critical_rate)
         return self.figure
 
-    def image(self):
+    def image(self) -> IPython.display.Image:
         """The current figure as an :class:`IPython.display.Image` (PNG).
 
         The figure is not registered with pyplot, so it is rendered here rather

@@ -11,12 +11,13 @@ import sympy as sm
 import sympy.physics.mechanics as me
 
 from ._checks import check_instance, check_name, check_positive
+from ._types import Scalar
 
 #: Density of aluminium in kg/m^3 (a typical wrought alloy such as 6061 is 2700).
 ALUMINIUM_DENSITY = 2700.0
 
 
-def beam_mass(length, width, thickness, density=ALUMINIUM_DENSITY):
+def beam_mass(length: Scalar, width: Scalar, thickness: Scalar, density: Scalar = ALUMINIUM_DENSITY) -> Scalar:
     """Mass in kg of a uniform rectangular beam: ``density * length * width * thickness``.
 
     Parameters are in m and kg/m^3; each may be a number or a sympy expression.
@@ -26,7 +27,7 @@ def beam_mass(length, width, thickness, density=ALUMINIUM_DENSITY):
     return density * length * width * thickness
 
 
-def beam_inertia_about_centre(mass, length, width):
+def beam_inertia_about_centre(mass: Scalar, length: Scalar, width: Scalar) -> Scalar:
     """Moment of inertia in kg m^2 of a uniform beam about the axis through its centre
     normal to the ``length`` x ``width`` face: ``mass * (length**2 + width**2) / 12``.
     """
@@ -35,7 +36,7 @@ def beam_inertia_about_centre(mass, length, width):
     return mass * (length**2 + width**2) / 12
 
 
-def beam_inertia_about_end(mass, length, width):
+def beam_inertia_about_end(mass: Scalar, length: Scalar, width: Scalar) -> Scalar:
     """Moment of inertia in kg m^2 about a parallel axis through the middle of one end,
     by the parallel-axis theorem: ``I_centre + mass * (length / 2)**2``.
     """
@@ -46,10 +47,10 @@ def uniform_beam(
     name: str,
     frame: me.ReferenceFrame,
     masscenter: me.Point,
-    mass,
-    length,
-    width,
-    thickness=0,
+    mass: Scalar,
+    length: Scalar,
+    width: Scalar,
+    thickness: Scalar = 0,
 ) -> me.RigidBody:
     """A :class:`~sympy.physics.mechanics.RigidBody` for a uniform rectangular beam.
 

@@ -37,6 +37,7 @@ import sympy as sm
 from scipy.special import ellipj, ellipk
 
 from ._checks import check_finite_array, check_positive
+from ._types import ArrayLike, Quantity
 from .frames import HALF
 
 __all__ = [
@@ -55,7 +56,7 @@ def _is_symbolic(*values) -> bool:
     return any(isinstance(v, sm.Basic) and not v.is_number for v in values)
 
 
-def natural_frequency(m, g, L, J, *, com_fraction=HALF):
+def natural_frequency(m: Quantity, g: Quantity, L: Quantity, J: Quantity, *, com_fraction: Quantity = HALF) -> Quantity:
     """Small-amplitude angular frequency ``omega_n = sqrt(m g d / J)`` in rad/s.
 
     Parameters
@@ -86,7 +87,7 @@ def natural_frequency(m, g, L, J, *, com_fraction=HALF):
     return float(result) if result.ndim == 0 else result
 
 
-def critical_rate(m, g, L, J, *, com_fraction=HALF):
+def critical_rate(m: Quantity, g: Quantity, L: Quantity, J: Quantity, *, com_fraction: Quantity = HALF) -> Quantity:
     """Initial rate at the bottom (rad/s) that just reaches the upright position.
 
     Energy: the kinetic energy ``J omega_c**2 / 2`` must lift the centre of mass
@@ -113,7 +114,7 @@ def _cases(omega0, omega_n) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return omega0, omega_n, omega0 / (2 * omega_n)
 
 
-def period(omega0, omega_n):
+def period(omega0: ArrayLike, omega_n: ArrayLike) -> float | np.ndarray:
     """Exact period in s of the motion started at the bottom with rate ``omega0`` (rad/s).
 
     Oscillation (``|omega0| < 2 omega_n``): the time of one full swing,
@@ -133,7 +134,7 @@ def period(omega0, omega_n):
     return float(result) if result.ndim == 0 else result
 
 
-def amplitude(omega0, omega_n):
+def amplitude(omega0: ArrayLike, omega_n: ArrayLike) -> float | np.ndarray:
     """Largest angle reached in rad, ``2 asin(|k|)``; ``pi`` on the separatrix, ``inf`` for rotation.
 
     Shape ``np.shape(omega0)``; a float for a scalar ``omega0``.
@@ -144,7 +145,7 @@ def amplitude(omega0, omega_n):
     return float(result) if result.ndim == 0 else result
 
 
-def period_from_amplitude(theta_max, omega_n):
+def period_from_amplitude(theta_max: ArrayLike, omega_n: ArrayLike) -> float | np.ndarray:
     """Exact period in s of an oscillation of amplitude ``theta_max`` (rad, ``0 <= theta_max < pi``).
 
     ``4 K(sin(theta_max / 2)**2) / omega_n``: the amplitude fixes
@@ -163,7 +164,7 @@ def period_from_amplitude(theta_max, omega_n):
     return float(result) if np.ndim(result) == 0 else result
 
 
-def motion(t, omega0, omega_n) -> tuple[np.ndarray, np.ndarray]:
+def motion(t: ArrayLike, omega0: ArrayLike, omega_n: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """Exact ``(theta, rate)`` in rad and rad/s at times ``t`` (s) from ``theta(0) = 0``, ``theta'(0) = omega0``.
 
     Oscillation: ``theta = 2 asin(k sn(omega_n t | k**2))``,
@@ -204,11 +205,11 @@ def motion(t, omega0, omega_n) -> tuple[np.ndarray, np.ndarray]:
     return theta + 0.0, rate + 0.0
 
 
-def angle(t, omega0, omega_n) -> np.ndarray:
+def angle(t: ArrayLike, omega0: ArrayLike, omega_n: ArrayLike) -> np.ndarray:
     """Exact angle ``theta(t)`` in rad; see :func:`motion`. Shape ``np.shape(omega0) + np.shape(t)``."""
     return motion(t, omega0, omega_n)[0]
 
 
-def rate(t, omega0, omega_n) -> np.ndarray:
+def rate(t: ArrayLike, omega0: ArrayLike, omega_n: ArrayLike) -> np.ndarray:
     """Exact rate ``theta'(t)`` in rad/s; see :func:`motion`. Shape ``np.shape(omega0) + np.shape(t)``."""
     return motion(t, omega0, omega_n)[1]

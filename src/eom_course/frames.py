@@ -14,6 +14,7 @@ import sympy as sm
 import sympy.physics.mechanics as me
 
 from ._checks import check_instance, check_name, check_positive
+from ._types import Scalar
 
 HALF = sm.Rational(1, 2)
 
@@ -39,7 +40,7 @@ class PlanarLink:
     rate: sm.Expr
 
 
-def link_frame(name: str, parent: me.ReferenceFrame, angle, rate=None) -> me.ReferenceFrame:
+def link_frame(name: str, parent: me.ReferenceFrame, angle: sm.Expr, rate: sm.Expr | None = None) -> me.ReferenceFrame:
     """A frame ``name`` rotated by ``angle`` (rad) about ``parent.z``.
 
     If ``rate`` is given, the angular velocity is set to ``rate * parent.z``
@@ -59,10 +60,10 @@ def planar_link(
     name: str,
     parent: me.ReferenceFrame,
     pivot: me.Point,
-    angle,
-    rate,
-    length,
-    com_fraction=HALF,
+    angle: sm.Expr,
+    rate: sm.Expr | None,
+    length: Scalar,
+    com_fraction: Scalar = HALF,
     frame_name: str | None = None,
 ) -> PlanarLink:
     """Build the frame and the points of a planar link hanging from ``pivot``.

@@ -14,6 +14,7 @@ import sympy as sm
 import sympy.physics.mechanics as me
 
 from ._checks import check_identifier, check_positive
+from ._types import Scalar
 from .bodies import uniform_beam
 from .frames import PlanarLink, planar_link
 
@@ -62,7 +63,13 @@ class MechanicalModel:
 
 
 def rigid_pendulum(
-    m=None, L=None, w=None, g=None, *, angle_name: str = "theta", rate_name: str = "omega"
+    m: Scalar | None = None,
+    L: Scalar | None = None,
+    w: Scalar | None = None,
+    g: Scalar | None = None,
+    *,
+    angle_name: str = "theta",
+    rate_name: str = "omega",
 ) -> MechanicalModel:
     """The course's worked example: a uniform beam swinging about one end.
 

@@ -16,6 +16,7 @@ import sympy as sm
 import sympy.physics.mechanics as me
 
 from ._checks import check_dynamic_symbols, check_parameter_values
+from ._types import Expressions
 from .eom import FirstOrderEOM
 
 
@@ -137,7 +138,7 @@ def make_rhs(eom: FirstOrderEOM, params: Mapping, *, cse: bool = True) -> Numeri
 
 
 def make_function(
-    exprs, states: Sequence[sm.Expr], params: Mapping, *, cse: bool = True
+    exprs: Expressions, states: Sequence[sm.Expr], params: Mapping, *, cse: bool = True
 ) -> Callable[[np.ndarray], np.ndarray]:
     """A numeric function of the states for one expression or a list of them.
 

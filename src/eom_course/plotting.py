@@ -26,6 +26,7 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import FuncFormatter, MultipleLocator
 
 from ._checks import check_finite_array
+from ._types import ArrayLike
 from .simulate import Simulation, Sweep
 
 #: Blue (lowest) to red (highest) through green and yellow: the middle 80 % of
@@ -151,8 +152,8 @@ def plot_time_history(
 
 
 def plot_phase(
-    x,
-    y,
+    x: ArrayLike,
+    y: ArrayLike,
     *,
     ax: Axes | None = None,
     xlabel: str = "Angle $\\theta$ (rad)",
@@ -184,9 +185,9 @@ def plot_phase(
 
 def colored_lines(
     ax: Axes,
-    x,
-    y,
-    values,
+    x: ArrayLike,
+    y: ArrayLike,
+    values: ArrayLike,
     *,
     cmap: str | Colormap = BLUE_TO_RED,
     norm: Normalize | None = None,
@@ -245,7 +246,7 @@ def colored_lines(
 
 def plot_sweep(
     sweep: Sweep,
-    values,
+    values: ArrayLike,
     *,
     value_label: str,
     spectra: tuple | None = None,
@@ -335,8 +336,8 @@ def plot_sweep(
 
 
 def plot_dominant_frequency(
-    values,
-    freq,
+    values: ArrayLike,
+    freq: ArrayLike,
     *,
     critical: float | None = None,
     critical_label: str = "$\\omega_c$",

@@ -15,6 +15,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from ._checks import check_choice, check_finite_array, check_number, check_time_span
+from ._types import Events
 
 #: Solvers of solve_ivp that the helpers accept.
 METHODS = ("rk45", "rk23", "dop853", "radau", "bdf", "lsoda")
@@ -204,7 +205,7 @@ def simulate(
     atol: float = ATOL,
     n_points: int = N_POINTS,
     t_eval: Sequence[float] | None = None,
-    events=None,
+    events: Events = None,
     names: Sequence[str] | None = None,
     max_step: float = np.inf,
 ) -> Simulation:
